@@ -12,7 +12,10 @@
 //! - [`trajectory`]: 6-DOF and 3-DOF flight with guidance and autopilot;
 //! - [`optim`]: problem files, LHS, PSO/MOPSO, the resumable driver and
 //!   its design database, problem-agnostic;
-//! - [`mdo`]: the coupled analysis, its evaluator and the studies.
+//! - [`mdo`]: the coupled analysis, its evaluator and the studies;
+//! - [`cli`]: the `lvmdo` commands as functions, and the records they
+//!   print with `--json` (the binary and the Python bindings call them, so
+//!   both give the same numbers under the same keys).
 
 pub use lvmdo_aero as aero;
 pub use lvmdo_bus as bus;
@@ -22,3 +25,8 @@ pub use lvmdo_optim as optim;
 pub use lvmdo_propulsion as propulsion;
 pub use lvmdo_structure as structure;
 pub use lvmdo_trajectory as trajectory;
+
+// The commands name the crates as `lvmdo::…`, as a user's code would.
+extern crate self as lvmdo;
+
+pub mod cli;

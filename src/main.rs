@@ -4,7 +4,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-mod cli;
+use lvmdo::cli;
 
 /// lvmdo: multidisciplinary design optimization of launch vehicles
 /// (Minotaur-I with a LOX/HTPB hybrid last stage).

@@ -23,35 +23,48 @@ pub struct Args {
     pub json: bool,
 }
 
-/// One row of the output (JSON keys as documented in the CLI help).
-#[derive(Serialize)]
-struct Row {
-    altitude_m: f64,
-    temperature_k: f64,
-    pressure_pa: f64,
-    density_kg_m3: f64,
-    speed_of_sound_m_s: Option<f64>,
-    dynamic_viscosity_pa_s: Option<f64>,
+/// One row of the output, its fields the JSON keys (the Python bindings
+/// return the same keys).
+#[derive(Serialize, Debug, Clone, Copy, PartialEq)]
+pub struct Row {
+    /// Geometric altitude, m.
+    pub altitude_m: f64,
+    /// Kinetic temperature, K.
+    pub temperature_k: f64,
+    /// Pressure, Pa.
+    pub pressure_pa: f64,
+    /// Density, kg/m³.
+    pub density_kg_m3: f64,
+    /// Speed of sound, m/s (defined to 86 km).
+    pub speed_of_sound_m_s: Option<f64>,
+    /// Dynamic viscosity, Pa·s (defined to 86 km).
+    pub dynamic_viscosity_pa_s: Option<f64>,
+}
+
+impl Row {
+    /// The atmosphere at `altitude_m` (geometric, m).
+    pub fn at(altitude_m: f64) -> Result<Row, EnvironmentError> {
+        let a: AtmosphereState = us1976(altitude_m)?;
+        Ok(Row {
+            altitude_m,
+            temperature_k: a.temperature_k,
+            pressure_pa: a.pressure_pa,
+            density_kg_m3: a.density_kg_m3,
+            speed_of_sound_m_s: a.speed_of_sound_m_s,
+            dynamic_viscosity_pa_s: a.dynamic_viscosity_pa_s,
+        })
+    }
 }
 
 fn row(altitude_km: f64) -> Result<Row, CliError> {
     let km = finite("--altitude-km", altitude_km)?;
-    let altitude_m = km * 1000.0;
-    let a: AtmosphereState = us1976(altitude_m).map_err(|e| match e {
+    Row::at(km * 1000.0).map_err(|e| match e {
         EnvironmentError::AltitudeOutOfRange { min_m, max_m, .. } => input_error(format!(
             "--altitude-km = {km} is outside the US 1976 range [{} km, {} km]",
             min_m / 1000.0,
             max_m / 1000.0
         )),
         other => input_error(format!("--altitude-km = {km}: {other}")),
-    })?;
-    Ok(Row {
-        altitude_m,
-        temperature_k: a.temperature_k,
-        pressure_pa: a.pressure_pa,
-        density_kg_m3: a.density_kg_m3,
-        speed_of_sound_m_s: a.speed_of_sound_m_s,
-        dynamic_viscosity_pa_s: a.dynamic_viscosity_pa_s,
     })
 }
 

@@ -69,6 +69,26 @@ fn json_sample(s: &FlightSample) -> JsonSample {
     }
 }
 
+/// A scenario flown: the scenario as read and the flight.
+pub struct Flown {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// The flight.
+    pub outcome: lvmdo_trajectory::rigid_body::FreeFlightOutcome,
+}
+
+/// Fly the scenario `text` (TOML); `label` names it in errors.
+pub fn fly_text(label: &str, text: &str) -> Result<Flown, CliError> {
+    let scenario = Scenario::from_toml(text).map_err(|e| input_error(format!("{label}: {e}")))?;
+    let initial = VehicleState::from_geodetic(&scenario.initial, 0.0)
+        .map_err(|e| input_error(format!("{label}: {e}")))?;
+    let flight = FreeFlight::new(&scenario.body).map_err(|e| input_error(format!("{label}: {e}")))?;
+    let outcome = flight
+        .fly(&initial, &scenario.settings)
+        .map_err(|e| input_error(format!("{label}: {e}")))?;
+    Ok(Flown { scenario, outcome })
+}
+
 /// Run `lvmdo fly`.
 pub fn run(args: Args) -> CliResult {
     let (label, text) = match &args.scenario {
@@ -82,13 +102,7 @@ pub fn run(args: Args) -> CliResult {
             EXAMPLE_SCENARIO.to_string(),
         ),
     };
-    let scenario = Scenario::from_toml(&text).map_err(|e| input_error(format!("{label}: {e}")))?;
-    let initial = VehicleState::from_geodetic(&scenario.initial, 0.0)
-        .map_err(|e| input_error(format!("{label}: {e}")))?;
-    let flight = FreeFlight::new(&scenario.body).map_err(|e| input_error(format!("{label}: {e}")))?;
-    let outcome = flight
-        .fly(&initial, &scenario.settings)
-        .map_err(|e| input_error(format!("{label}: {e}")))?;
+    let Flown { scenario, outcome } = fly_text(&label, &text)?;
     let result = &outcome.result;
     let termination = format!("{:?}", result.termination);
 

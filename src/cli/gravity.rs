@@ -28,17 +28,59 @@ pub struct Args {
     pub json: bool,
 }
 
-#[derive(Serialize)]
-struct Output {
-    latitude_deg: f64,
-    longitude_deg: f64,
-    altitude_m: f64,
-    model: &'static str,
-    position_ecef_m: [f64; 3],
-    ecef_m_s2: [f64; 3],
-    ned_m_s2: [f64; 3],
-    magnitude_m_s2: f64,
+/// The output, its fields the JSON keys (the Python bindings return the
+/// same keys).
+#[derive(Serialize, Debug, Clone, Copy, PartialEq)]
+pub struct Output {
+    /// Geodetic latitude, deg.
+    pub latitude_deg: f64,
+    /// Longitude, deg, positive east.
+    pub longitude_deg: f64,
+    /// Height above the WGS-84 ellipsoid, m.
+    pub altitude_m: f64,
+    /// `point mass + J2` or `point mass`.
+    pub model: &'static str,
+    /// The point in ECEF, m.
+    pub position_ecef_m: [f64; 3],
+    /// The acceleration in ECEF, m/s².
+    pub ecef_m_s2: [f64; 3],
+    /// The acceleration in local north-east-down components, m/s².
+    pub ned_m_s2: [f64; 3],
+    /// Its magnitude, m/s².
+    pub magnitude_m_s2: f64,
 }
+
+impl Output {
+    /// The gravitational acceleration at a geodetic point (degrees and m;
+    /// the caller checks the ranges), point mass + J2 or point mass alone.
+    pub fn at(lat_deg: f64, lon_deg: f64, altitude_m: f64, point_mass: bool) -> Output {
+        let site = Geodetic::from_degrees(lat_deg, lon_deg, altitude_m);
+        let r = geodetic_to_ecef(&site);
+        let (model, g): (&'static str, _) = if point_mass {
+            ("point mass", PointMass::default().acceleration(&r))
+        } else {
+            ("point mass + J2", J2Gravity::default().acceleration(&r))
+        };
+        let ned = ned_basis(site.latitude_rad, site.longitude_rad) * g;
+        Output {
+            latitude_deg: lat_deg,
+            longitude_deg: lon_deg,
+            altitude_m: site.altitude_m,
+            model,
+            position_ecef_m: [r.x, r.y, r.z],
+            ecef_m_s2: [g.x, g.y, g.z],
+            ned_m_s2: [ned.x, ned.y, ned.z],
+            magnitude_m_s2: g.norm(),
+        }
+    }
+}
+
+/// The ranges the command takes: latitude and longitude (deg), height (km).
+pub const LATITUDE_DEG: (f64, f64) = (-90.0, 90.0);
+/// Longitude range, deg.
+pub const LONGITUDE_DEG: (f64, f64) = (-180.0, 360.0);
+/// Height range, km.
+pub const ALTITUDE_KM: (f64, f64) = (-100.0, 1.0e6);
 
 fn check(option: &str, value: f64, min: f64, max: f64) -> Result<f64, super::CliError> {
     let v = finite(option, value)?;
@@ -51,27 +93,11 @@ fn check(option: &str, value: f64, min: f64, max: f64) -> Result<f64, super::Cli
 
 /// Run `lvmdo gravity`.
 pub fn run(args: Args) -> CliResult {
-    let lat = check("--lat-deg", args.lat_deg, -90.0, 90.0)?;
-    let lon = check("--lon-deg", args.lon_deg, -180.0, 360.0)?;
-    let alt_km = check("--alt-km", args.alt_km, -100.0, 1.0e6)?;
-    let site = Geodetic::from_degrees(lat, lon, alt_km * 1000.0);
-    let r = geodetic_to_ecef(&site);
-    let (model, g): (&'static str, _) = if args.point_mass {
-        ("point mass", PointMass::default().acceleration(&r))
-    } else {
-        ("point mass + J2", J2Gravity::default().acceleration(&r))
-    };
-    let ned = ned_basis(site.latitude_rad, site.longitude_rad) * g;
-    let out = Output {
-        latitude_deg: lat,
-        longitude_deg: lon,
-        altitude_m: site.altitude_m,
-        model,
-        position_ecef_m: [r.x, r.y, r.z],
-        ecef_m_s2: [g.x, g.y, g.z],
-        ned_m_s2: [ned.x, ned.y, ned.z],
-        magnitude_m_s2: g.norm(),
-    };
+    let lat = check("--lat-deg", args.lat_deg, LATITUDE_DEG.0, LATITUDE_DEG.1)?;
+    let lon = check("--lon-deg", args.lon_deg, LONGITUDE_DEG.0, LONGITUDE_DEG.1)?;
+    let alt_km = check("--alt-km", args.alt_km, ALTITUDE_KM.0, ALTITUDE_KM.1)?;
+    let out = Output::at(lat, lon, alt_km * 1000.0, args.point_mass);
+    let (g, ned, model) = (out.ecef_m_s2, out.ned_m_s2, out.model);
     if args.json {
         return print_json(&out);
     }
@@ -80,8 +106,8 @@ pub fn run(args: Args) -> CliResult {
     println!();
     println!("| frame | x / north, m/s² | y / east, m/s² | z / down, m/s² |");
     println!("|---|---:|---:|---:|");
-    println!("| ECEF | {:.9} | {:.9} | {:.9} |", g.x, g.y, g.z);
-    println!("| NED | {:.9} | {:.9} | {:.9} |", ned.x, ned.y, ned.z);
+    println!("| ECEF | {:.9} | {:.9} | {:.9} |", g[0], g[1], g[2]);
+    println!("| NED | {:.9} | {:.9} | {:.9} |", ned[0], ned[1], ned[2]);
     println!();
     println!("|g| = {:.9} m/s²", out.magnitude_m_s2);
     Ok(())

@@ -24,10 +24,13 @@ pub struct Args {
     /// Replace the last stage by the LOX/HTPB hybrid sized from the motor variables.
     #[arg(long)]
     pub hybrid: bool,
+    /// The hybrid motor's design variables.
     #[command(flatten)]
     pub motor: HybridArgs,
+    /// The hybrid stage's hardware preset and its overrides.
     #[command(flatten)]
     pub hardware: HardwareArgs,
+    /// The Minotaur-I vehicle variant.
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// List every inert item of the hybrid stage (name, material, wall,

@@ -23,6 +23,10 @@ use std::fmt;
 pub enum CliError {
     /// Bad input from the user: a message naming the value; exit status 2.
     Input(String),
+    /// Well-formed input describing a design that cannot exist (a motor
+    /// the sizing rejects, a stage the structure cannot build); exit
+    /// status 2, as bad input. The Python bindings raise `DesignError`.
+    Design(String),
     /// The run itself failed (I/O, a solver): exit status 1.
     Failed(anyhow::Error),
 }
@@ -31,7 +35,7 @@ impl CliError {
     /// The process exit status for this error.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Input(_) => 2,
+            CliError::Input(_) | CliError::Design(_) => 2,
             CliError::Failed(_) => 1,
         }
     }
@@ -40,7 +44,7 @@ impl CliError {
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CliError::Input(m) => write!(f, "{m}"),
+            CliError::Input(m) | CliError::Design(m) => write!(f, "{m}"),
             CliError::Failed(e) => write!(f, "{e:#}"),
         }
     }

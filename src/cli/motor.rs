@@ -31,6 +31,7 @@ use super::{
 /// Options of `lvmdo motor` (defaults: the article's design 20245).
 #[derive(clap::Args)]
 pub struct Args {
+    /// The hybrid motor's design variables.
     #[command(flatten)]
     pub motor: HybridArgs,
     /// Use a constant theoretical c*, m/s, instead of the equilibrium table
@@ -43,6 +44,7 @@ pub struct Args {
     /// Hybrid constants (TOML with the layout of crates/propulsion/data/minotaur-i/hybrid.toml); default: embedded.
     #[arg(long)]
     pub constants: Option<PathBuf>,
+    /// The hybrid stage's hardware preset and its overrides.
     #[command(flatten)]
     pub hardware: HardwareArgs,
     /// Print a JSON object instead of the Markdown summary.
@@ -54,9 +56,9 @@ pub struct Args {
 }
 
 /// The JSON summary.
-#[derive(Serialize)]
-struct Summary<'a> {
-    design: &'a HybridDesign,
+#[derive(Serialize, Clone)]
+struct Summary {
+    design: HybridDesign,
     fuel: Fuel,
     isp_s: f64,
     thrust_avg_n: f64,
@@ -84,16 +86,16 @@ struct Summary<'a> {
     fuel_residual_kg: f64,
     volumetric_loading: f64,
     grain_outer_diameter_m: f64,
-    hardware: &'a str,
+    hardware: String,
     feed: Feed,
     inert_mass_kg: f64,
     stage_mass_kg: f64,
     it_over_w0_s: f64,
-    warnings: &'a [String],
+    warnings: Vec<String>,
 }
 
 /// The feed system in the JSON summary.
-#[derive(Serialize)]
+#[derive(Serialize, Clone)]
 struct Feed {
     kind: FeedKind,
     /// The tank pressure (regulated: constant; blowdown: at ignition).
@@ -107,7 +109,8 @@ struct Feed {
     blowdown: Option<BlowdownSizing>,
 }
 
-fn load_constants(path: Option<&Path>) -> Result<HybridConstants, CliError> {
+/// The hybrid constants of a file (None: the embedded Minotaur-I ones).
+pub fn load_constants(path: Option<&Path>) -> Result<HybridConstants, CliError> {
     match path {
         None => HybridConstants::minotaur_i().map_err(|e| CliError::Failed(e.into())),
         Some(p) => {
@@ -119,32 +122,42 @@ fn load_constants(path: Option<&Path>) -> Result<HybridConstants, CliError> {
     }
 }
 
-/// Run `lvmdo motor`.
-pub fn run(args: Args) -> CliResult {
-    let constants = load_constants(args.constants.as_deref())?;
-    let design = args.motor.design()?;
-    let hardware = args.hardware.load()?;
+/// A sized and weighed hybrid motor: the internal ballistics and the
+/// summary `lvmdo motor --json` prints.
+pub struct SizedMotor {
+    /// The motor, with its thrust curve and ballistics history.
+    pub motor: HybridMotor,
+    summary: Summary,
+}
+
+impl SizedMotor {
+    /// The summary as `lvmdo motor --json` prints it.
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::to_value(&self.summary).unwrap_or(serde_json::Value::Null)
+    }
+
+    /// The stage's warnings (a LOX-incompatible material, ...).
+    pub fn warnings(&self) -> &[String] {
+        &self.summary.warnings
+    }
+}
+
+/// Size `design` with `hardware` (LOX and the preset's fuel), march its
+/// ballistics and weigh the stage. `combustion` replaces the equilibrium
+/// table by a constant c* and γ (textbook checks); `constants` default to
+/// the embedded Minotaur-I ones.
+pub fn size(
+    design: HybridDesign,
+    hardware: Arc<lvmdo::bus::hardware::Hardware>,
+    constants: HybridConstants,
+    combustion: Option<CombustionPoint>,
+) -> Result<SizedMotor, CliError> {
     let fuel = hardware.preset.grain.fuel;
     // The model of the preset's fuel; `Propulsion::new` takes it as the
     // HTPB one too, which this command never asks for with another fuel.
-    let model: Arc<dyn CombustionModel> = match (args.c_star_m_s, args.gamma) {
-        (Some(c_star), Some(gamma)) => {
-            let c_star_m_s = finite("--c-star-m-s", c_star)?;
-            let gamma = finite("--gamma", gamma)?;
-            if c_star_m_s <= 0.0 {
-                return Err(input_error(format!("--c-star-m-s = {c_star_m_s} must be > 0")));
-            }
-            if gamma <= 1.0 {
-                return Err(input_error(format!("--gamma = {gamma} must be > 1")));
-            }
-            Arc::new(ConstantCombustion(CombustionPoint {
-                t_chamber_k: f64::NAN,
-                molecular_weight: f64::NAN,
-                gamma,
-                c_star_m_s,
-            }))
-        }
-        _ => Arc::new(
+    let model: Arc<dyn CombustionModel> = match combustion {
+        Some(point) => Arc::new(ConstantCombustion(point)),
+        None => Arc::new(
             CombustionTable::lox_default(fuel)
                 .with_context(|| format!("building the LOX/{fuel} combustion table"))?,
         ),
@@ -159,13 +172,12 @@ pub fn run(args: Args) -> CliResult {
     .with_hardware(hardware.clone());
     let motor = propulsion
         .size_hybrid(&design)
-        .map_err(|e: PropulsionError| input_error(format!("this design cannot exist: {e}")))?;
+        .map_err(|e: PropulsionError| CliError::Design(format!("this design cannot exist: {e}")))?;
     let stage = weigh(&propulsion, &design, hardware)?;
     let it_w0 =
         it_over_w0(motor.total_impulse_ns, stage.stage_mass_kg).map_err(|e| CliError::Failed(e.into()))?;
-    print_warnings(&stage.warnings);
     let summary = Summary {
-        design: &design,
+        design,
         fuel,
         isp_s: motor.isp_vac_s,
         thrust_avg_n: motor.thrust_avg_n,
@@ -193,7 +205,7 @@ pub fn run(args: Args) -> CliResult {
         fuel_residual_kg: motor.fuel_residual_kg,
         volumetric_loading: motor.volumetric_loading,
         grain_outer_diameter_m: 2.0 * motor.grain_outer_radius_m,
-        hardware: &stage.hardware,
+        hardware: stage.hardware.clone(),
         feed: Feed {
             kind: motor.feed,
             tank_pressure_pa: motor.tank_pressure_pa,
@@ -206,8 +218,37 @@ pub fn run(args: Args) -> CliResult {
         inert_mass_kg: stage.inert_mass_kg,
         stage_mass_kg: stage.stage_mass_kg,
         it_over_w0_s: it_w0,
-        warnings: &stage.warnings,
+        warnings: stage.warnings,
     };
+    Ok(SizedMotor { motor, summary })
+}
+
+/// Run `lvmdo motor`.
+pub fn run(args: Args) -> CliResult {
+    let constants = load_constants(args.constants.as_deref())?;
+    let design = args.motor.design()?;
+    let hardware = args.hardware.load()?;
+    let combustion = match (args.c_star_m_s, args.gamma) {
+        (Some(c_star), Some(gamma)) => {
+            let c_star_m_s = finite("--c-star-m-s", c_star)?;
+            let gamma = finite("--gamma", gamma)?;
+            if c_star_m_s <= 0.0 {
+                return Err(input_error(format!("--c-star-m-s = {c_star_m_s} must be > 0")));
+            }
+            if gamma <= 1.0 {
+                return Err(input_error(format!("--gamma = {gamma} must be > 1")));
+            }
+            Some(CombustionPoint {
+                t_chamber_k: f64::NAN,
+                molecular_weight: f64::NAN,
+                gamma,
+                c_star_m_s,
+            })
+        }
+        _ => None,
+    };
+    let SizedMotor { motor, summary } = size(design, hardware, constants, combustion)?;
+    print_warnings(&summary.warnings);
     if let Some(dir) = &args.out {
         write_curves(dir, &motor)?;
     }
@@ -229,13 +270,13 @@ pub fn weigh(
         .evaluate(&PropulsionInput {
             last_stage: LastStage::Hybrid(*design),
         })
-        .map_err(|e| input_error(format!("this design cannot exist: {e}")))?;
+        .map_err(|e| CliError::Design(format!("this design cannot exist: {e}")))?;
     let structure = Structure::minotaur_i()
         .map_err(|e| CliError::Failed(e.into()))?
         .with_hardware(hardware);
     let stack = structure
         .stack(&motors)
-        .map_err(|e| input_error(format!("the design gives no valid stage: {e}")))?;
+        .map_err(|e| CliError::Design(format!("the design gives no valid stage: {e}")))?;
     stack
         .stages
         .last()
@@ -243,8 +284,8 @@ pub fn weigh(
         .ok_or_else(|| CliError::Failed(anyhow::anyhow!("the stack has no hybrid stage")))
 }
 
-fn markdown(s: &Summary<'_>, m: &HybridMotor) -> String {
-    let d = s.design;
+fn markdown(s: &Summary, m: &HybridMotor) -> String {
+    let d = &s.design;
     let mut o = String::new();
     let fuel = s.fuel.as_str().to_uppercase();
     let _ = writeln!(o, "# LOX/{fuel} hybrid motor\n");
@@ -371,7 +412,7 @@ fn markdown(s: &Summary<'_>, m: &HybridMotor) -> String {
         "\nStage mass = propellant burned + inert; the inert mass is the structure discipline's \
          (`lvmdo mass --hybrid --breakdown` lists every item); It/w0 = propellant × Isp / stage mass."
     );
-    for w in s.warnings {
+    for w in &s.warnings {
         let _ = writeln!(o, "\n**Warning:** {w}");
     }
     o

@@ -23,50 +23,54 @@ pub struct Args {
     /// Problem file (TOML); default: the embedded article problem
     /// (crates/mdo/data/problem/hybrid_stage.toml).
     #[arg(long, value_name = "FILE")]
-    problem: Option<PathBuf>,
+    pub problem: Option<PathBuf>,
     /// Particles in the swarm (default: the problem's, 100).
     #[arg(long)]
-    swarm: Option<usize>,
+    pub swarm: Option<usize>,
     /// Iterations including the initial swarm (default: the problem's, 300).
     #[arg(long)]
-    iterations: Option<usize>,
+    pub iterations: Option<usize>,
     /// Random seed (default: the problem's).
     #[arg(long)]
-    seed: Option<u64>,
+    pub seed: Option<u64>,
     /// Design database (SQLite). An existing run is never overwritten: pass
     /// --resume to continue it, or name another file.
     #[arg(long, value_name = "FILE", default_value = "lvmdo-designs.db")]
-    db: PathBuf,
+    pub db: PathBuf,
     /// Continue the run stored in --db (same problem, seed and settings).
     #[arg(long)]
-    resume: bool,
+    pub resume: bool,
     /// Single-objective PSO (weighted sum, Deb's rules) or MOPSO.
     #[arg(long, value_enum, default_value = "pso")]
-    mode: ModeArg,
+    pub mode: ModeArg,
     /// Fly the candidates 3-DOF instead of 6-DOF.
     #[arg(long)]
-    three_dof: bool,
+    pub three_dof: bool,
     /// Print a JSON summary instead of Markdown.
     #[arg(long)]
-    json: bool,
+    pub json: bool,
     /// Write SVG plots (convergence, feasible designs, Pareto front, best
     /// trajectory against the reference) and CSV into this directory.
     #[arg(long, value_name = "DIR")]
-    out: Option<PathBuf>,
+    pub out: Option<PathBuf>,
     /// Worker threads (default: all cores). Results do not depend on it.
     #[arg(long)]
-    threads: Option<usize>,
+    pub threads: Option<usize>,
     /// Hardware preset of the hybrid last stage (name or preset file);
     /// overrides the problem file's `hardware` (default: `article`).
     #[command(flatten)]
-    hardware: HardwareArgs,
+    pub hardware: HardwareArgs,
+    /// The Minotaur-I vehicle variant; overrides the problem file's.
     #[command(flatten)]
-    vehicle: VehicleArgs,
+    pub vehicle: VehicleArgs,
 }
 
-#[derive(clap::ValueEnum, Clone, Copy)]
-enum ModeArg {
+/// `--mode`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum ModeArg {
+    /// Single-objective PSO (weighted sum, Deb's rules).
     Pso,
+    /// Multi-objective PSO (Pareto archive).
     Mopso,
 }
 
@@ -77,8 +81,62 @@ fn opt_err(e: OptimizeError) -> CliError {
     }
 }
 
+/// A finished run, as [`execute`] hands it to its caller.
+pub struct Finished<'a> {
+    problem: &'a Problem,
+    result: &'a lvmdo::mdo::driver::RunResult,
+    evaluator: &'a CoupledEvaluator<'a>,
+    reference: &'a lvmdo::mdo::coupled::CoupledEvaluation,
+    wall_s: f64,
+    hardware_name: &'a str,
+    warnings: &'a [String],
+}
+
+impl Finished<'_> {
+    /// The summary `lvmdo optimize --json` prints.
+    pub fn summary_json(&self) -> serde_json::Value {
+        summary_json(
+            self.problem,
+            self.result,
+            self.wall_s,
+            self.reference,
+            self.hardware_name,
+            self.warnings,
+        )
+    }
+}
+
 /// Run `lvmdo optimize`.
 pub fn run(a: Args) -> CliResult {
+    let json = a.json;
+    execute(&a, !json, |f| {
+        if let Some(dir) = &a.out {
+            write_plots(dir, f.result, f.evaluator, f.reference)?;
+        }
+        if json {
+            print_json(&f.summary_json())
+        } else {
+            print_text(&summary_markdown(
+                f.problem,
+                f.result,
+                f.wall_s,
+                f.reference,
+                &a.db,
+                f.hardware_name,
+            ))
+        }
+    })
+}
+
+/// Run the optimization `a` asks for (its `json` and `out` left to the
+/// caller, which `finish` receives the finished run), with a progress bar
+/// on the terminal when `progress` is set. Every evaluation is in the
+/// design database before `finish` is called.
+pub fn execute<R>(
+    a: &Args,
+    progress: bool,
+    finish: impl FnOnce(&Finished<'_>) -> Result<R, CliError>,
+) -> Result<R, CliError> {
     let started = Instant::now();
     let mut problem = match &a.problem {
         Some(p) => Problem::from_file(p),
@@ -138,7 +196,7 @@ pub fn run(a: Args) -> CliResult {
             .unwrap_or_else(|_| ProgressStyle::default_bar())
             .progress_chars("=> "),
     );
-    if a.json {
+    if !progress {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
     let output_names: Vec<String> = OUTPUTS.iter().map(|s| s.to_string()).collect();
@@ -173,27 +231,14 @@ pub fn run(a: Args) -> CliResult {
 
     // The original stage, flown with the reference guidance, for Table 6.
     let reference = analysis.evaluate(&analysis.reference_design(), &options);
-    if let Some(dir) = &a.out {
-        write_plots(dir, &result, &evaluator, &reference)?;
-    }
     let hardware_name = analysis.hardware().preset.name.clone();
-    if a.json {
-        print_json(&summary_json(
-            &problem,
-            &result,
-            wall_s,
-            &reference,
-            &hardware_name,
-            &warnings,
-        ))
-    } else {
-        print_text(&summary_markdown(
-            &problem,
-            &result,
-            wall_s,
-            &reference,
-            &a.db,
-            &hardware_name,
-        ))
-    }
+    finish(&Finished {
+        problem: &problem,
+        result: &result,
+        evaluator: &evaluator,
+        reference: &reference,
+        wall_s,
+        hardware_name: &hardware_name,
+        warnings: &warnings,
+    })
 }

@@ -24,6 +24,7 @@ pub struct DesignArgs {
     /// Fly a LOX/HTPB hybrid last stage instead of the original Orion 38.
     #[arg(long)]
     pub hybrid: bool,
+    /// The hybrid motor's design variables.
     #[command(flatten)]
     pub motor: HybridArgs,
     /// Pitch-over kick TVC_first, deg (default: the reference flight's).
@@ -62,8 +63,10 @@ pub struct DesignArgs {
     /// attitude left to the moment balance; see the README).
     #[arg(long, value_name = "MODE")]
     pub guidance: Option<String>,
+    /// The hybrid stage's hardware preset and its overrides.
     #[command(flatten)]
     pub hardware: HardwareArgs,
+    /// The Minotaur-I vehicle variant.
     #[command(flatten)]
     pub vehicle: VehicleArgs,
 }
@@ -133,7 +136,9 @@ pub struct FidelityArgs {
     output: OutputArgs,
 }
 
-fn analysis(design: &DesignArgs) -> Result<CoupledAnalysis, CliError> {
+/// The coupled analysis the options ask for: vehicle variant, hardware
+/// preset with its overrides, guidance mode.
+pub fn analysis(design: &DesignArgs) -> Result<CoupledAnalysis, CliError> {
     let hardware = design.hardware.load()?;
     let vehicle = load_vehicle(design.vehicle.vehicle.as_deref())?;
     let mut analysis = CoupledAnalysis::for_vehicle(&vehicle)
@@ -256,7 +261,9 @@ fn outcome_text(o: &Outcome) -> String {
     }
 }
 
-fn case_json(c: &StudyCase, analysis: &CoupledAnalysis) -> Value {
+/// A study case as `lvmdo reference --json` prints it (one object per case
+/// in `dof` and `fidelity`); the Python bindings return the same record.
+pub fn case_json(c: &StudyCase, analysis: &CoupledAnalysis) -> Value {
     let ev = &c.evaluation;
     let ins = ev.insertion;
     let target = &analysis.mission.target;

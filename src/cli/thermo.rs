@@ -36,28 +36,46 @@ pub struct Args {
     pub json: bool,
 }
 
-/// The JSON output.
-#[derive(Serialize)]
-struct Output {
-    oxidizer: String,
-    fuel: String,
-    mixture_ratio: f64,
-    pc_pa: f64,
-    area_ratio: f64,
-    t_chamber_k: f64,
-    molecular_weight: f64,
+/// The output, its fields the JSON keys (the Python bindings return the
+/// same keys).
+#[derive(Serialize, Debug, Clone)]
+pub struct Output {
+    /// Oxidizer name.
+    pub oxidizer: String,
+    /// Fuel name.
+    pub fuel: String,
+    /// Oxidizer-to-fuel mass ratio.
+    pub mixture_ratio: f64,
+    /// Chamber pressure, Pa.
+    pub pc_pa: f64,
+    /// Nozzle area ratio A_e/A_t.
+    pub area_ratio: f64,
+    /// Adiabatic flame temperature, K.
+    pub t_chamber_k: f64,
+    /// Molecular weight of the chamber gas, kg/kmol.
+    pub molecular_weight: f64,
     /// Frozen γ at chamber composition.
-    gamma: f64,
-    gamma_s_equilibrium: f64,
-    cp_frozen_j_kg_k: f64,
-    cp_equilibrium_j_kg_k: f64,
-    c_star_m_s: f64,
-    cf_vac: f64,
-    isp_vac_s: f64,
-    pc_over_pe: f64,
-    t_exit_k: f64,
-    expansion: Expansion,
-    element_residual: f64,
+    pub gamma: f64,
+    /// Equilibrium isentropic exponent γ_s at the chamber.
+    pub gamma_s_equilibrium: f64,
+    /// Frozen specific heat, J/(kg·K).
+    pub cp_frozen_j_kg_k: f64,
+    /// Equilibrium specific heat, J/(kg·K).
+    pub cp_equilibrium_j_kg_k: f64,
+    /// Characteristic velocity, m/s.
+    pub c_star_m_s: f64,
+    /// Vacuum thrust coefficient.
+    pub cf_vac: f64,
+    /// Vacuum specific impulse, s.
+    pub isp_vac_s: f64,
+    /// Chamber-to-exit pressure ratio.
+    pub pc_over_pe: f64,
+    /// Exit temperature, K.
+    pub t_exit_k: f64,
+    /// Frozen or shifting expansion.
+    pub expansion: Expansion,
+    /// Largest element-balance residual of the equilibrium solution.
+    pub element_residual: f64,
 }
 
 fn thermo_error(e: ThermoError) -> CliError {
@@ -77,8 +95,9 @@ const MAX_EPS: f64 = 1000.0;
 const MIN_PC_MPA: f64 = 1.0e-3;
 const MIN_EPS: f64 = 1.001;
 
-/// Run `lvmdo thermo`.
-pub fn run(args: Args) -> CliResult {
+/// The chamber equilibrium and nozzle performance `args` ask for (its
+/// `json` ignored); bad input is an error naming the option.
+pub fn compute(args: &Args) -> Result<Output, CliError> {
     let of = finite("--of", args.of)?;
     let pc_mpa = finite("--pc-mpa", args.pc_mpa)?;
     let eps = finite("--eps", args.eps)?;
@@ -117,7 +136,7 @@ pub fn run(args: Args) -> CliResult {
     }
     .map_err(thermo_error)?;
     let e = &c.equilibrium;
-    let out = Output {
+    Ok(Output {
         oxidizer: ox.name.clone(),
         fuel: fuel.name.clone(),
         mixture_ratio: of,
@@ -136,7 +155,13 @@ pub fn run(args: Args) -> CliResult {
         t_exit_k: n.t_exit_k,
         expansion: n.expansion,
         element_residual: e.element_residual,
-    };
+    })
+}
+
+/// Run `lvmdo thermo`.
+pub fn run(args: Args) -> CliResult {
+    let out = compute(&args)?;
+    let (of, pc_mpa, eps) = (out.mixture_ratio, args.pc_mpa, out.area_ratio);
     if args.json {
         return print_json(&out);
     }

@@ -34,7 +34,6 @@
 
 use std::path::PathBuf;
 
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::database::{DesignDatabase, RunRecord};
@@ -475,7 +474,7 @@ fn evaluate_iteration(
     n: usize,
     n_outputs: usize,
 ) -> Result<Vec<EvaluatedDesign>, OptimizeError> {
-    let evals: Vec<Evaluation> = positions.par_iter().map(|x| evaluator.evaluate(x)).collect();
+    let evals: Vec<Evaluation> = crate::evaluation::evaluate_batch(evaluator, positions);
     let mut designs = Vec::with_capacity(n);
     for (p, (x, e)) in positions.iter().zip(evals).enumerate() {
         let id = (iteration * n + p + 1) as u64;

@@ -97,3 +97,20 @@ pub trait Evaluator: Sync {
     /// same evaluation, bit for bit, on any thread.
     fn evaluate(&self, x: &[f64]) -> Evaluation;
 }
+
+/// Evaluate many designs in parallel on rayon's current thread pool, the
+/// results in the order of `designs`: the one place where the optimizer
+/// (each iteration's swarm), the Python bindings (`evaluate_batch`) and
+/// any other batch of designs meet the thread pool. Each evaluation is
+/// [`Evaluator::evaluate`]'s, so the results are the same bit for bit for
+/// any thread count.
+pub fn evaluate_batch<X>(evaluator: &(impl Evaluator + ?Sized), designs: &[X]) -> Vec<Evaluation>
+where
+    X: AsRef<[f64]> + Sync,
+{
+    use rayon::prelude::*;
+    designs
+        .par_iter()
+        .map(|x| evaluator.evaluate(x.as_ref()))
+        .collect()
+}

@@ -1,0 +1,158 @@
+"""The coupled analysis from Python: equal to the command line and to the
+optimizer's own evaluations bit for bit, bad input named, no panic over the
+design box."""
+
+import json
+try:
+    import tomllib
+except ImportError:  # Python < 3.11
+    tomllib = None
+
+import numpy as np
+import pytest
+
+import lvmdo
+from conftest import normalised
+
+
+@pytest.fixture(scope="module")
+def catalog():
+    return lvmdo.CoupledAnalysis.minotaur_i()
+
+
+@pytest.fixture(scope="module")
+def article():
+    return lvmdo.CoupledAnalysis.minotaur_i(vehicle="article-table-2")
+
+
+def without_objectives(record):
+    record = dict(record)
+    objectives = record.pop("objectives")
+    return normalised(record), objectives
+
+
+def test_the_original_vehicle_equals_lvmdo_reference(cli, catalog):
+    ours, objectives = without_objectives(catalog.evaluate())
+    assert ours == cli("reference", "--json")
+    assert ours["outcome"] == "feasible"
+    assert set(objectives) >= {"altitude_error_percent", "velocity_error_percent", "inverse_it_over_w0"}
+
+
+def test_design_20245_equals_lvmdo_reference_hybrid(cli, catalog):
+    ours, _ = without_objectives(catalog.evaluate(lvmdo.HybridDesign()))
+    assert ours == cli("reference", "--hybrid", "--json")
+
+
+def test_three_dof_and_the_article_vehicle_equal_the_command_line(cli, article):
+    three = lvmdo.CoupledAnalysis.minotaur_i(three_dof=True)
+    assert without_objectives(three.evaluate())[0] == cli("reference", "--three-dof", "--json")
+    given = dict(tvc_first_deg=1.5, tvc_last_deg=2.5)
+    ours = without_objectives(article.evaluate(lvmdo.HybridDesign(t_burn_s=40.0), **given))[0]
+    assert ours == cli(
+        "reference", "--vehicle", "article-table-2", "--hybrid", "--t-burn-s", "40",
+        "--tvc-first-deg", "1.5", "--tvc-last-deg", "2.5", "--json",
+    )
+
+
+def test_evaluate_batch_equals_the_optimizers_database(cli, article, tmp_path):
+    # A small run of `lvmdo optimize` stores each design's vector and
+    # evaluation; the same vectors through evaluate_batch give the same
+    # numbers, column for column.
+    db = tmp_path / "run.db"
+    cli("optimize", "--swarm", "6", "--iterations", "2", "--seed", "7", "--db", str(db), "--json")
+    stored = cli("designs", "--db", str(db), "--json")["designs"]
+    x = np.array([[d["x_" + name] for name in article.variables] for d in stored])
+    y = article.evaluate_batch(x)
+    columns = article.columns
+    assert y.shape == (len(stored), len(columns))
+    code = {"feasible": lvmdo.FEASIBLE, "infeasible": lvmdo.INFEASIBLE, "error": lvmdo.REJECTED}
+    for row, d in zip(y, stored):
+        assert row[0] == code[d["outcome"]]
+        for k, name in enumerate(columns[1:], start=1):
+            assert normalised(float(row[k])) == d[name], (name, row[k], d[name])
+
+
+def test_optimize_from_python_equals_the_command_line(cli, tmp_path):
+    ours = lvmdo.optimize(swarm=4, iterations=2, seed=3, db=tmp_path / "py.db")
+    theirs = cli("optimize", "--swarm", "4", "--iterations", "2", "--seed", "3", "--db", str(tmp_path / "cli.db"), "--json")
+    for record in (ours, theirs):
+        record.pop("wall_s", None)
+        record.pop("evaluations_per_s", None)
+    assert normalised(ours) == theirs
+    with pytest.raises(ValueError, match="mode"):
+        lvmdo.optimize(mode="annealing", db=tmp_path / "x.db")
+
+
+def test_evaluate_batch_is_deterministic_and_names_bad_input(catalog):
+    x = np.array([[0.9, 2.0, 36.65, 2.678e6, 2.765, 8.55, 0.095], [2.0, 1.5, 50.0, 3.5e6, 2.0, 10.0, 0.12]])
+    a, b = catalog.evaluate_batch(x), catalog.evaluate_batch(x[::-1].copy())
+    assert np.array_equal(a, b[::-1], equal_nan=True)
+    with pytest.raises(ValueError, match=r"x has shape \(2, 3\)"):
+        catalog.evaluate_batch(np.zeros((2, 3)))
+    bad = x.copy()
+    bad[1, 3] = np.nan
+    with pytest.raises(ValueError, match=r"x\[1, 3\] \(p1_pa\) = NaN"):
+        catalog.evaluate_batch(bad)
+    with pytest.raises(ValueError, match="not a number"):
+        catalog.evaluate_batch([["a"] * 7])
+
+
+def test_no_panic_over_the_design_box(catalog):
+    # Corners, the centre and a stratified sample of the article's box, and
+    # beyond it: every row is an outcome (a rejected design is NaN with code
+    # 2), never an exception.
+    lower, upper = np.array(catalog.bounds).T
+    rng = np.random.default_rng(20245)
+    n = 24
+    strata = (np.argsort(rng.random((n, lower.size)), axis=0) + rng.random((n, lower.size))) / n
+    x = np.vstack([lower, upper, 0.5 * (lower + upper), lower + strata * (upper - lower), 1.3 * upper, 0.7 * lower])
+    y = catalog.evaluate_batch(x)
+    assert set(np.unique(y[:, 0])) <= {lvmdo.FEASIBLE, lvmdo.INFEASIBLE, lvmdo.REJECTED}
+    rejected = y[:, 0] == lvmdo.REJECTED
+    assert np.isnan(y[rejected, 1:]).all()
+    assert np.isfinite(y[~rejected, 1:]).all()
+
+
+def test_bad_keywords_raise_value_error_naming_them(catalog):
+    with pytest.raises(ValueError, match="tvc_first_deg = inf"):
+        catalog.evaluate(tvc_first_deg=float("inf"))
+    with pytest.raises(ValueError, match="vehicle nope"):
+        lvmdo.CoupledAnalysis.minotaur_i(vehicle="nope")
+    with pytest.raises(ValueError, match="guidance nope"):
+        lvmdo.CoupledAnalysis.minotaur_i(guidance="nope")
+    with pytest.raises(ValueError, match="payload_kg = -1"):
+        catalog.evaluate(payload_kg=-1.0)
+
+
+def test_a_flight_has_its_histories_as_arrays_and_the_reference_events(catalog):
+    f = catalog.fly()
+    n = len(f)
+    assert n > 100
+    for name in ("t_s", "altitude_m", "speed_m_s", "flight_path_angle_deg", "mach", "dynamic_pressure_pa",
+                 "latitude_deg", "longitude_deg", "mass_kg", "thrust_n"):
+        assert getattr(f, name).shape == (n,), name
+    assert f.attitude_deg.shape == (n, 3)
+    assert np.all(np.diff(f.t_s) > 0)
+    # Mass is conserved or spent, never gained.
+    assert np.all(np.diff(f.mass_kg) <= 0)
+    assert [e["event"] for e in f.events] == [e["event"] for e in catalog.evaluate()["events"]]
+    assert f.termination == "Insertion"
+
+
+def test_fly_scenario_equals_lvmdo_fly_from_a_file_and_from_a_dict(cli, repo):
+    path = repo / "crates" / "trajectory" / "data" / "scenarios" / "sphere_drop.toml"
+    theirs = cli("fly", str(path), "--json")
+    from_file = lvmdo.fly_scenario(path)
+    assert from_file.t_s.tolist() == [s["t_s"] for s in theirs["samples"]]
+    assert from_file.altitude_m.tolist() == [s["altitude_m"] for s in theirs["samples"]]
+    assert from_file.events == theirs["events"]
+    assert from_file.derivative_evaluations == theirs["derivative_evaluations"]
+    with open(path, "rb") as f:
+        from_dict = lvmdo.fly_scenario(tomllib.load(f))
+    assert np.array_equal(from_dict.altitude_m, from_file.altitude_m)
+    with pytest.raises(ValueError, match="scenario dict"):
+        lvmdo.fly_scenario({"name": "no body"})
+
+
+def test_results_are_json_serialisable(catalog):
+    json.dumps(normalised(catalog.evaluate()))
