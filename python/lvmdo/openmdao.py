@@ -16,7 +16,8 @@ exist in closed form). A design that cannot exist raises OpenMDAO's
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional
+from contextlib import contextmanager
+from typing import Any, Dict, Iterator, List, Optional
 
 import numpy as np
 import openmdao.api as om
@@ -29,6 +30,16 @@ __all__ = ["AtmosphereComp", "CoupledComp", "GravityComp", "PropulsionComp", "Th
 def openmdao_units(unit: str) -> Optional[str]:
     """The OpenMDAO unit of a problem file's unit (``1``: dimensionless)."""
     return None if unit in ("1", "", "-") else unit
+
+
+@contextmanager
+def _as_openmdao_errors() -> Iterator[None]:
+    """lvmdo's rejection of a point as OpenMDAO's AnalysisError, which
+    drivers record as a failed case."""
+    try:
+        yield
+    except (ValueError, lvmdo.AnalysisError) as e:
+        raise om.AnalysisError(str(e)) from e
 
 
 class AtmosphereComp(om.ExplicitComponent):
@@ -99,13 +110,11 @@ class ThermoComp(om.ExplicitComponent):
 
     def compute(self, inputs: Any, outputs: Any) -> None:
         o = self.options
-        try:
+        with _as_openmdao_errors():
             t = lvmdo.thermo(
                 o["oxidizer"], o["fuel"], float(inputs["of"][0]), float(inputs["pc"][0]), float(inputs["eps"][0]),
                 o["shifting"],
             )
-        except (ValueError, lvmdo.AnalysisError) as e:
-            raise om.AnalysisError(str(e)) from e
         outputs["c_star"] = t["c_star_m_s"]
         outputs["isp_vac"] = t["isp_vac_s"]
         outputs["t_chamber"] = t["t_chamber_k"]
@@ -139,7 +148,7 @@ class PropulsionComp(om.ExplicitComponent):
 
     def compute(self, inputs: Any, outputs: Any) -> None:
         o = self.options
-        try:
+        with _as_openmdao_errors():
             design = lvmdo.HybridDesign(
                 t_burn_s=float(inputs["t_burn"][0]),
                 p1_pa=float(inputs["p1"][0]),
@@ -148,8 +157,6 @@ class PropulsionComp(om.ExplicitComponent):
                 d_throat_m=float(inputs["d_throat"][0]),
             )
             m = lvmdo.size_motor(design, hardware=o["hardware"], fuel=o["fuel"], feed=o["feed"])
-        except (ValueError, lvmdo.AnalysisError) as e:
-            raise om.AnalysisError(str(e)) from e
         outputs["isp"] = m["isp_s"]
         outputs["thrust_avg"] = m["thrust_avg_n"]
         outputs["propellant_mass"] = m["propellant_mass_kg"]

@@ -24,6 +24,7 @@ use lvmdo::mdo::coupled::{AnalysisOptions, CoupledAnalysis as Analysis, Design, 
 use lvmdo::mdo::evaluation::{Evaluator, Outcome};
 use lvmdo::mdo::evaluator::CoupledEvaluator;
 use lvmdo::mdo::problem::Problem;
+use lvmdo::mdo::studies::StudyCase;
 use lvmdo::propulsion::{HybridDesign as Motor, LastStage};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
@@ -540,6 +541,12 @@ impl CoupledAnalysis {
         Ok(d)
     }
 
+    /// Fly the design as `lvmdo reference` does, the GIL released.
+    fn reference(&self, py: Python<'_>, design: Option<Motor>, kw: DesignKeywords) -> PyResult<StudyCase> {
+        let d = self.design(design, kw)?;
+        Ok(py.detach(|| lvmdo::mdo::studies::reference(&self.analysis, &d, self.dof)))
+    }
+
     fn evaluator(&self) -> PyResult<CoupledEvaluator<'_>> {
         CoupledEvaluator::new(&self.analysis, &self.problem, self.options)
             .map_err(|e| PyValueError::new_err(e.to_string()))
@@ -703,8 +710,7 @@ impl CoupledAnalysis {
             payload_kg,
             lead_s,
         };
-        let d = self.design(design.map(|d| d.inner), kw)?;
-        let case = py.detach(|| lvmdo::mdo::studies::reference(&self.analysis, &d, self.dof));
+        let case = self.reference(py, design.map(|d| d.inner), kw)?;
         let mut v = cli::studies::case_json(&case, &self.analysis);
         v["objectives"] = serde_json::to_value(case.evaluation.objectives)
             .map_err(|e| AnalysisError::new_err(e.to_string()))?;
@@ -731,8 +737,7 @@ impl CoupledAnalysis {
             payload_kg,
             lead_s,
         };
-        let d = self.design(design.map(|d| d.inner), kw)?;
-        let case = py.detach(|| lvmdo::mdo::studies::reference(&self.analysis, &d, self.dof));
+        let case = self.reference(py, design.map(|d| d.inner), kw)?;
         let Some(flight) = &case.evaluation.flight else {
             return Err(DesignError::new_err(match &case.evaluation.outcome {
                 Outcome::Error { discipline, reason } => format!("{discipline}: {reason}"),
