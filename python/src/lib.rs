@@ -223,6 +223,14 @@ fn thermo<'py>(
     eps: f64,
     shifting: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
+    // The library checks the pressure in MPa, as the command line takes it;
+    // name the value as given here, in Pa.
+    let (min, max) = (cli::thermo::MIN_PC_MPA * 1e6, cli::thermo::MAX_PC_MPA * 1e6);
+    if !(min..=max).contains(&pc_pa) {
+        return Err(PyValueError::new_err(format!(
+            "pc_pa = {pc_pa}: the chamber pressure must be in [{min}, {max}] Pa"
+        )));
+    }
     let args = cli::thermo::Args {
         oxidizer: oxidizer.to_string(),
         fuel: fuel.to_string(),

@@ -110,6 +110,10 @@ def test_thermo_rejects_bad_input_naming_it():
         lvmdo.thermo(of=-1.0)
     with pytest.raises(ValueError, match="fuel: unknown propellant"):
         lvmdo.thermo(fuel="XX")
+    with pytest.raises(ValueError, match=r"pc_pa = 10: the chamber pressure must be in \[1000, 10000000000\] Pa"):
+        lvmdo.thermo(pc_pa=10.0)
+    with pytest.raises(ValueError, match="pc_pa = NaN"):
+        lvmdo.thermo(pc_pa=float("nan"))
 
 
 def test_hybrid_design_defaults_to_design_20245_and_checks_its_values():

@@ -87,13 +87,16 @@ fn thermo_error(e: ThermoError) -> CliError {
     }
 }
 
-/// Largest O/F, chamber pressure (MPa) and area ratio `thermo` takes.
-const MAX_OF: f64 = 50.0;
-const MAX_PC_MPA: f64 = 1.0e4;
-const MAX_EPS: f64 = 1000.0;
-/// Smallest chamber pressure (MPa) and area ratio `thermo` takes.
-const MIN_PC_MPA: f64 = 1.0e-3;
-const MIN_EPS: f64 = 1.001;
+/// Largest O/F `thermo` takes.
+pub const MAX_OF: f64 = 50.0;
+/// Largest chamber pressure `thermo` takes, MPa.
+pub const MAX_PC_MPA: f64 = 1.0e4;
+/// Largest area ratio `thermo` takes.
+pub const MAX_EPS: f64 = 1000.0;
+/// Smallest chamber pressure `thermo` takes, MPa.
+pub const MIN_PC_MPA: f64 = 1.0e-3;
+/// Smallest area ratio `thermo` takes.
+pub const MIN_EPS: f64 = 1.001;
 
 /// The chamber equilibrium and nozzle performance `args` ask for (its
 /// `json` ignored); bad input is an error naming the option.
