@@ -195,14 +195,7 @@ fn gravity<'py>(
     d.set_item("latitude_deg", scalar(|o| o.latitude_deg).into_pyarray(py))?;
     d.set_item("longitude_deg", scalar(|o| o.longitude_deg).into_pyarray(py))?;
     d.set_item("altitude_m", scalar(|o| o.altitude_m).into_pyarray(py))?;
-    d.set_item(
-        "model",
-        if point_mass {
-            "point mass"
-        } else {
-            "point mass + J2"
-        },
-    )?;
+    d.set_item("model", cli::gravity::model_name(point_mass))?;
     d.set_item("position_ecef_m", vector(|o| o.position_ecef_m)?)?;
     d.set_item("ecef_m_s2", vector(|o| o.ecef_m_s2)?)?;
     d.set_item("ned_m_s2", vector(|o| o.ned_m_s2)?)?;
@@ -397,7 +390,7 @@ fn size_motor<'py>(
             cli::motor::size(design, hardware, constants, None)
         })
         .map_err(py_err)?;
-    let out = to_py(py, &sized.json())?;
+    let out = to_py(py, &sized.json().map_err(py_err)?)?;
     let m = &sized.motor;
     let curve = PyDict::new(py);
     curve.set_item("time_s", m.curve.time_s.clone().into_pyarray(py))?;

@@ -56,22 +56,31 @@ impl Output {
     pub fn at(lat_deg: f64, lon_deg: f64, altitude_m: f64, point_mass: bool) -> Output {
         let site = Geodetic::from_degrees(lat_deg, lon_deg, altitude_m);
         let r = geodetic_to_ecef(&site);
-        let (model, g): (&'static str, _) = if point_mass {
-            ("point mass", PointMass::default().acceleration(&r))
+        let g = if point_mass {
+            PointMass::default().acceleration(&r)
         } else {
-            ("point mass + J2", J2Gravity::default().acceleration(&r))
+            J2Gravity::default().acceleration(&r)
         };
         let ned = ned_basis(site.latitude_rad, site.longitude_rad) * g;
         Output {
             latitude_deg: lat_deg,
             longitude_deg: lon_deg,
             altitude_m: site.altitude_m,
-            model,
+            model: model_name(point_mass),
             position_ecef_m: [r.x, r.y, r.z],
             ecef_m_s2: [g.x, g.y, g.z],
             ned_m_s2: [ned.x, ned.y, ned.z],
             magnitude_m_s2: g.norm(),
         }
+    }
+}
+
+/// The name of the model, as the output's `model` says it.
+pub fn model_name(point_mass: bool) -> &'static str {
+    if point_mass {
+        "point mass"
+    } else {
+        "point mass + J2"
     }
 }
 

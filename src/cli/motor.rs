@@ -132,13 +132,8 @@ pub struct SizedMotor {
 
 impl SizedMotor {
     /// The summary as `lvmdo motor --json` prints it.
-    pub fn json(&self) -> serde_json::Value {
-        serde_json::to_value(&self.summary).unwrap_or(serde_json::Value::Null)
-    }
-
-    /// The stage's warnings (a LOX-incompatible material, ...).
-    pub fn warnings(&self) -> &[String] {
-        &self.summary.warnings
+    pub fn json(&self) -> Result<serde_json::Value, CliError> {
+        serde_json::to_value(&self.summary).map_err(|e| CliError::Failed(e.into()))
     }
 }
 
