@@ -21,11 +21,11 @@
 //! The separation impulse and the body's lift are not modelled.
 
 use lvmdo_environment::atmosphere::us1976_flight;
-use lvmdo_environment::earth::{OMEGA_RAD_S, ecef_to_geodetic};
+use lvmdo_environment::earth::{OMEGA_RAD_S, ecef_to_geodetic, eci_to_ecef};
 use nalgebra::{SVector, Vector3};
 
 use crate::dopri5::{DormandPrince, Tolerances, locate_on_dense};
-use crate::dynamics::{Gravity, Weather, ecef_and_height, wind_eci};
+use crate::dynamics::{Gravity, Weather, ellipsoid_height_m, wind_eci};
 use crate::error::{TrajectoryError, finite, positive};
 
 /// A point mass with a drag area.
@@ -119,19 +119,14 @@ pub enum BallisticEnd {
 
 type Ballistic = SVector<f64, 6>;
 
-/// The point mass's derivative at `t` (s since the epoch where ECI and
-/// ECEF coincide): gravity and drag along the air-relative velocity.
-fn derivative(
-    body: &BallisticBody,
-    weather: &Weather,
-    gravity: &Gravity,
-    t: f64,
-    x: &Ballistic,
-    dx: &mut Ballistic,
-) {
+/// The point mass's derivative: gravity and drag along the air-relative
+/// velocity. Neither depends on the time in ECI (gravity and the height are
+/// symmetric about the spin axis, the air co-rotates, the wind is a profile
+/// in height), so the time is not an argument.
+fn derivative(body: &BallisticBody, weather: &Weather, gravity: &Gravity, x: &Ballistic, dx: &mut Ballistic) {
     let r = Vector3::new(x[0], x[1], x[2]);
     let v = Vector3::new(x[3], x[4], x[5]);
-    let (_, h) = ecef_and_height(t, &r);
+    let h = ellipsoid_height_m(&r);
     let rho = us1976_flight(h).density_kg_m3 * weather.density_scale;
     let mut a = gravity.acceleration(&r);
     if rho > 0.0 {
@@ -185,7 +180,7 @@ pub fn fly_ballistic(
     let mu = settings.gravity.mu_m3_s2();
     let mut x = Ballistic::from_iterator(r_eci_m.iter().chain(&v_eci_m_s).copied());
     let ground = settings.ground_altitude_m;
-    let height = |t: f64, x: &Ballistic| ecef_and_height(t, &Vector3::new(x[0], x[1], x[2])).1;
+    let height = |_: f64, x: &Ballistic| ellipsoid_height_m(&Vector3::new(x[0], x[1], x[2]));
     if height(t_s, &x) <= ground {
         return Err(TrajectoryError::bad(
             "start altitude_m",
@@ -194,7 +189,7 @@ pub fn fly_ballistic(
         ));
     }
     let mut f =
-        |t: f64, x: &Ballistic, dx: &mut Ballistic| derivative(body, weather, &settings.gravity, t, x, dx);
+        |_: f64, x: &Ballistic, dx: &mut Ballistic| derivative(body, weather, &settings.gravity, x, dx);
     let mut dp = DormandPrince::<6>::new();
     let mut end = None;
     let t_end = t_s + settings.max_duration_s;
@@ -246,7 +241,7 @@ pub fn fly_ballistic(
 fn impact(t: f64, x: &Ballistic) -> BallisticEnd {
     let r = Vector3::new(x[0], x[1], x[2]);
     let v = Vector3::new(x[3], x[4], x[5]);
-    let (r_ecef, _) = ecef_and_height(t, &r);
+    let r_ecef = eci_to_ecef(&r, t);
     let g = ecef_to_geodetic(&r_ecef);
     let v_rel = Vector3::new(v.x + OMEGA_RAD_S * r.y, v.y - OMEGA_RAD_S * r.x, v.z);
     BallisticEnd::Impact {

@@ -376,19 +376,24 @@ pub struct Evaluation {
     pub inertia_kg_m2: Matrix3<f64>,
 }
 
-/// Height of the ECEF position above the WGS-84 ellipsoid measured along
-/// the geocentric radius, m: `|r| − R(φc)` with the ellipsoid radius
+/// Height of a position above the WGS-84 ellipsoid measured along the
+/// geocentric radius, m: `|r| − R(φc)` with the ellipsoid radius
 /// `R = a sqrt(1 − e²) / sqrt(1 − e² cos² φc)` at the geocentric latitude
 /// φc. It differs from the geodetic height (along the normal) by about
 /// `h δ²/2`, δ ≤ 0.19° the angle between normal and radius: under 1 m below
 /// 100 km (test below), which for the atmosphere is a density error under
 /// 0.02 %. Two square roots instead of the closed-form geodetic inversion
 /// (which costs ~5× more and was the largest term of the RK4 step).
+///
+/// It reads only `|r|` and the distance from the spin axis (`x² + y²`),
+/// which the Earth's rotation about z leaves unchanged, so the ECI and the
+/// ECEF components of one position give the same height (to rounding):
+/// the dynamics pass the ECI position and turn nothing into ECEF.
 #[inline]
-pub fn ellipsoid_height_m(r_ecef_m: &Vector3<f64>) -> f64 {
-    let r2 = r_ecef_m.norm_squared();
+pub fn ellipsoid_height_m(r_m: &Vector3<f64>) -> f64 {
+    let r2 = r_m.norm_squared();
     let r = r2.sqrt();
-    let cos2 = (r_ecef_m.x * r_ecef_m.x + r_ecef_m.y * r_ecef_m.y) / r2;
+    let cos2 = (r_m.x * r_m.x + r_m.y * r_m.y) / r2;
     let radius =
         EQUATORIAL_RADIUS_M * ((1.0 - ECCENTRICITY_SQUARED) / (1.0 - ECCENTRICITY_SQUARED * cos2)).sqrt();
     r - radius
@@ -475,16 +480,6 @@ fn evaluate_impl<const OUTPUTS: bool>(phase: &Phase<'_>, t_s: f64, x: &StateVect
     }
 }
 
-/// The ECEF position of the ECI position `r` at `t_s` (s since the epoch
-/// where the frames coincide), and its height above the ellipsoid
-/// ([`ellipsoid_height_m`]): the altitude every evaluation uses.
-#[inline(always)]
-pub fn ecef_and_height(t_s: f64, r: &Vector3<f64>) -> (Vector3<f64>, f64) {
-    let (s, c) = (OMEGA_RAD_S * t_s).sin_cos();
-    let r_ecef = Vector3::new(c * r.x + s * r.y, -s * r.x + c * r.y, r.z);
-    let h = ellipsoid_height_m(&r_ecef);
-    (r_ecef, h)
-}
 
 /// The attitude, rates, mass properties, motor, position on the rotating
 /// Earth, air and gravity of the state `x` at `t_s`. Without outputs, a
@@ -517,7 +512,7 @@ fn instant<const OUTPUTS: bool>(phase: &Phase<'_>, t_s: f64, x: &StateVector) ->
     };
 
     // Position on the rotating Earth and the co-rotating air.
-    let (_, altitude) = ecef_and_height(t_s, &r);
+    let altitude = ellipsoid_height_m(&r);
     let air = if OUTPUTS || phase.aero.is_some() || thrust_vac > 0.0 {
         let mut air = us1976_flight(altitude);
         // Exact for the standard scale (x · 1 = x).
@@ -978,7 +973,7 @@ mod tests {
         );
         let w = calm.v_air_eci_m_s - windy.v_air_eci_m_s;
         assert_relative_eq!(w.norm(), 20.0, max_relative = 1e-12);
-        let (r_ecef, _) = ecef_and_height(t, &position(&x));
+        let r_ecef = lvmdo_environment::earth::eci_to_ecef(&position(&x), t);
         let (s, c) = (OMEGA_RAD_S * t).sin_cos();
         let east_ecef = Vector3::new(-r_ecef.y, r_ecef.x, 0.0).normalize();
         let east_eci = Vector3::new(

@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use crate::body::{Aero, Motor, RigidMass};
 use crate::dopri5::locate_on_dense;
 use crate::dynamics::{
-    Evaluation, Fidelity, Gravity, Phase, StateVector, derivative, ecef_and_height, position, velocity,
+    Evaluation, Fidelity, Gravity, Phase, StateVector, derivative, ellipsoid_height_m, position, velocity,
 };
 use crate::error::{TrajectoryError, non_negative, positive};
 use crate::history;
@@ -334,7 +334,7 @@ impl FreeFlight {
                 events.push(history::event(EventKind::Apogee, None, &sa, &ea));
             }
             radial_prev = radial_now;
-            if ecef_and_height(t, &position(&x)).1 < settings.ground_altitude_m {
+            if ellipsoid_height_m(&position(&x)) < settings.ground_altitude_m {
                 // End on the impact, within 1 mm of the ground.
                 let (s, e, xt) = locate(&|_, et| et.altitude_m - settings.ground_altitude_m, 1e-3);
                 x = xt;
