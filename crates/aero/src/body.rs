@@ -280,7 +280,23 @@ pub fn check_nose_shape(
         why,
     };
     match shape {
-        NoseShape::Cone | NoseShape::TangentOgive | NoseShape::VonKarman => Ok(()),
+        NoseShape::Cone | NoseShape::VonKarman => Ok(()),
+        // The arc tangent to the base through the tip has its centre on
+        // the base plane, radius (l² + h²)/(2h); for l < h it is smaller
+        // than the tip's distance from that plane's axis point, so the arc
+        // swells ahead of the tip (its foremost point at x = l − ρ < 0) and
+        // meets the tip station again at r = h − l²/h, not 0: no pointed
+        // nose. l = h is the hemisphere.
+        NoseShape::TangentOgive if length_m < h => Err(invalid(
+            "length_m",
+            length_m,
+            format!(
+                "length_m = {length_m} m: a tangent ogive shorter than its radius rise ({h} m) \
+                 bulges ahead of its tip; make it at least {h} m long (equal is the hemisphere), \
+                 or use a `secant_ogive` (ogive_radius_m from (l² + h²)/(2l)) or a `cone`"
+            ),
+        )),
+        NoseShape::TangentOgive => Ok(()),
         NoseShape::SecantOgive { ogive_radius_m: rho } => {
             let min = min_ogive_radius(length_m, h);
             // Within round-off of the smallest radius is that radius.
@@ -796,7 +812,21 @@ mod tests {
         assert!(err.to_string().contains("blunt body"), "{err}");
         // The same check, directly, as body files make it.
         assert_eq!(check_nose_shape("x", blunt, 0.1, 0.0, 1.0), Err(err));
-        assert!(check_nose_shape("x", NoseShape::TangentOgive, 0.1, 0.0, 1.0).is_ok());
+        // A tangent ogive is pointed down to the hemisphere (l = h); a
+        // shorter one is refused, naming its length.
+        assert!(check_nose_shape("x", NoseShape::TangentOgive, 0.5, 0.0, 1.0).is_ok());
+        let short = check_nose_shape("x", NoseShape::TangentOgive, 0.1, 0.0, 1.0).unwrap_err();
+        assert!(
+            matches!(
+                short,
+                AeroError::InvalidNose {
+                    field: "length_m",
+                    ..
+                }
+            ),
+            "{short}"
+        );
+        assert!(short.to_string().contains("bulges ahead of its tip"), "{short}");
     }
 
     #[test]

@@ -30,6 +30,9 @@
 //! the last segment. Errors name the segment and its line in the file.
 //!
 //! The nose shapes' profiles are in [`crate::body`]. Their parameters:
+//! - `tangent_ogive`: none, but at least as long as the rise of its radius
+//!   `h` (equal: the hemisphere); a shorter one bulges ahead of its tip and
+//!   is refused, naming `length_m`;
 //! - `secant_ogive`: `ogive_radius_m`, the radius of its arc, from the
 //!   tangent ogive's `(l² + h²)/(2h)` (equal: the tangent ogive) to any
 //!   finite value (the larger, the closer to the cone), `l` the length and
@@ -349,6 +352,13 @@ mod tests {
         );
         let e = err(&OGIVE_CYLINDER.replace("tangent_ogive", "secant_ogive"));
         assert!(e.contains("line 4") && e.contains("needs ogive_radius_m"), "{e}");
+        let e = err(&OGIVE_CYLINDER.replace("length_m = 0.3", "length_m = 0.03"));
+        assert!(
+            e.contains("segments[0]")
+                && e.contains("length_m = 0.03 m")
+                && e.contains("bulges ahead of its tip"),
+            "{e}"
+        );
         let e = err(&OGIVE_CYLINDER.replace("kind = \"cylinder\"", "kind = \"cone\""));
         assert!(e.contains("only the first segment is a nose"), "{e}");
         let e = err(&OGIVE_CYLINDER.replace("cg_from_nose_m = 0.5", "cg_from_nose_m = 5.0"));

@@ -26,7 +26,8 @@ pub enum AeroError {
     InvalidNose {
         /// Configuration name.
         configuration: String,
-        /// The offending parameter (`ogive_radius_m` or `exponent`).
+        /// The offending parameter (`ogive_radius_m`, `exponent`, or a
+        /// tangent ogive's `length_m`).
         field: &'static str,
         /// Its value.
         value: f64,
