@@ -480,7 +480,6 @@ fn evaluate_impl<const OUTPUTS: bool>(phase: &Phase<'_>, t_s: f64, x: &StateVect
     }
 }
 
-
 /// The attitude, rates, mass properties, motor, position on the rotating
 /// Earth, air and gravity of the state `x` at `t_s`. Without outputs, a
 /// body with no aerodynamic table and no thrust skips the atmosphere
