@@ -41,10 +41,11 @@ pub struct Gimbal {
 }
 
 /// Small-angle attitude error (rad, body axes y and z) that rotates the
-/// body x axis onto the commanded direction `d_body` (unit, body axes).
+/// body x axis onto the commanded direction `d_body` (unit, body axes; its
+/// components cannot overflow a square, so no `hypot`).
 #[inline]
 pub fn attitude_error(d_body: &Vector3<f64>) -> (f64, f64) {
-    let s = d_body.y.hypot(d_body.z);
+    let s = (d_body.y * d_body.y + d_body.z * d_body.z).sqrt();
     if s <= 0.0 {
         return (0.0, 0.0);
     }
@@ -93,10 +94,14 @@ impl Gimbal {
             let jzz = e.inertia_kg_m2[(2, 2)];
             let my = jyy * (wn * wn * ey - kd * (omega_body.y - omega_cmd_body.y)) - e.aero_moment_body_n_m.y;
             let mz = jzz * (wn * wn * ez - kd * (omega_body.z - omega_cmd_body.z)) - e.aero_moment_body_n_m.z;
-            let lim = gains.max_deflection_rad.sin();
+            // The deflection whose moment is the command, within the
+            // gimbal's limit (asin is monotonic: limiting the angle is
+            // limiting the moment to l T sin(max), without a sine per
+            // sample).
+            let max = gains.max_deflection_rad;
             (
-                (my / authority).clamp(-lim, lim).asin(),
-                (mz / authority).clamp(-lim, lim).asin(),
+                (my / authority).clamp(-1.0, 1.0).asin().clamp(-max, max),
+                (mz / authority).clamp(-1.0, 1.0).asin().clamp(-max, max),
             )
         } else {
             (0.0, 0.0)

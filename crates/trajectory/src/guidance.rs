@@ -332,6 +332,13 @@ impl Guidance {
         )?;
         crate::error::positive("guidance.autopilot.damping_ratio", a.damping_ratio)?;
         crate::error::positive("guidance.autopilot.max_deflection_rad", a.max_deflection_rad)?;
+        if a.max_deflection_rad >= std::f64::consts::FRAC_PI_2 {
+            return Err(TrajectoryError::bad(
+                "guidance.autopilot.max_deflection_rad",
+                a.max_deflection_rad,
+                "must be below 90 degrees (a nozzle turned further thrusts backwards)",
+            ));
+        }
         crate::error::positive("guidance.autopilot.max_rate_rad_s", a.max_rate_rad_s)?;
         Ok(())
     }
@@ -655,10 +662,11 @@ impl GuidanceLaw {
     /// velocity left out of the plane by the Earth's rotation and the
     /// Earth-relative gravity turn is never removed and the orbit misses the
     /// target inclination by degrees.
-    #[inline]
+    ///
     /// `extra_yaw_rad` is added to the plane-steering yaw (the
     /// energy-management yaw; 0 otherwise); `plane_feedback = false` drops
     /// the plane steering (the yaw is then `extra_yaw_rad` alone).
+    #[inline]
     fn elevated(
         &self,
         r_eci_m: &Vector3<f64>,
@@ -683,10 +691,6 @@ impl GuidanceLaw {
         in_plane * yaw.cos() + n * yaw.sin()
     }
 
-    /// The inertial velocity's component along the normal of the target
-    /// plane through the position (m/s; positive on the side the
-    /// energy-management yaw first leans to).
-    #[inline]
     /// The energy-management yaw's next switch as a margin, positive
     /// before it and at or below zero after (NaN: no switch ahead): while
     /// yawing out, `sin ψ · remaining − v_n` (it turns back when the
@@ -714,6 +718,10 @@ impl GuidanceLaw {
         }
     }
 
+    /// The inertial velocity's component along the normal of the target
+    /// plane through the position (m/s; positive on the side the
+    /// energy-management yaw first leans to).
+    #[inline]
     fn out_of_plane_speed(&self, r_eci_m: &Vector3<f64>, v_eci_m_s: &Vector3<f64>) -> f64 {
         let up = r_eci_m.normalize();
         v_eci_m_s.dot(&self.target_plane_normal(&up, &r_eci_m.cross(v_eci_m_s)))
@@ -761,6 +769,18 @@ fn unit_or(v: &Vector3<f64>, fallback: &Vector3<f64>) -> Vector3<f64> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn a_gimbal_limit_of_90_degrees_or_more_is_refused() {
+        let mut g = Guidance::default();
+        assert!(g.validate().is_ok());
+        g.autopilot.max_deflection_rad = std::f64::consts::FRAC_PI_2;
+        let e = g.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("guidance.autopilot.max_deflection_rad") && e.contains("below 90"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn open_loop_deflections_and_their_3dof_directions() {
