@@ -751,6 +751,9 @@ mod proptests {
             l2 in 0.5f64..10.0,
         ) {
             let nose = [NoseShape::Cone, NoseShape::TangentOgive, NoseShape::VonKarman][shape];
+            // A tangent ogive is at least as long as its radius (a shorter
+            // one bulges ahead of its tip and is refused).
+            let l_nose = if nose == NoseShape::TangentOgive { l_nose.max(0.5 * d1) } else { l_nose };
             let cfg = body(nose, l_nose, d1, l1, d1 * d_ratio, l_fr, l2);
             let m = AeroModel::new().unwrap();
             let t = m.table(&cfg).unwrap();
