@@ -765,8 +765,9 @@ impl ConeIncidenceTable {
     /// half-angle `half_angle_rad` at free-stream `mach` (> 1): Rasmussen's
     /// closed form times the tabulated exact-to-closed-form ratio, with
     /// Mach and half-angle clamped to the table for the ratio (continuous
-    /// everywhere; beyond 30° and beyond detachment the ratio of the edge).
-    /// 0 for `half_angle_rad ≤ 0`, NaN for NaN input. Allocation-free.
+    /// everywhere; beyond 30° and beyond detachment the ratio of the edge),
+    /// bounded by the pitot pressure ([`pitot_bounded`]). 0 for
+    /// `half_angle_rad ≤ 0`, NaN for NaN input. Allocation-free.
     pub fn cone_cp(&self, mach: f64, half_angle_rad: f64) -> f64 {
         if mach.is_nan() || half_angle_rad.is_nan() {
             return f64::NAN;
@@ -774,8 +775,9 @@ impl ConeIncidenceTable {
         if half_angle_rad <= 0.0 {
             return 0.0;
         }
-        cone_cp_rasmussen(mach, half_angle_rad, self.gamma)
-            * self.bilinear(&self.cp_ratio, mach, half_angle_rad)
+        let cp = cone_cp_rasmussen(mach, half_angle_rad, self.gamma)
+            * self.bilinear(&self.cp_ratio, mach, half_angle_rad);
+        pitot_bounded(cp, mach, self.gamma)
     }
 }
 
@@ -791,14 +793,36 @@ pub(crate) fn shared_table(gamma: f64) -> Option<&'static ConeIncidenceTable> {
 /// Zero-incidence surface pressure coefficient of a sharp cone, exact
 /// (Taylor–Maccoll): from the air table solved once per process; for another γ a
 /// direct solution per call (about 20 µs), with Rasmussen's closed form
-/// where that has none (detached shock, `M tan θc` under 5e-3).
+/// where that has none (detached shock, `M tan θc` under 5e-3); either
+/// bounded by the pitot pressure ([`pitot_bounded`]).
 #[inline]
 pub fn cone_cp(mach: f64, half_angle_rad: f64, gamma: f64) -> f64 {
     match shared_table(gamma) {
         Some(t) => t.cone_cp(mach, half_angle_rad),
-        None => cone_pressure_coefficient(mach, half_angle_rad, gamma)
-            .unwrap_or_else(|| cone_cp_rasmussen(mach, half_angle_rad, gamma)),
+        None => pitot_bounded(
+            cone_pressure_coefficient(mach, half_angle_rad, gamma)
+                .unwrap_or_else(|| cone_cp_rasmussen(mach, half_angle_rad, gamma)),
+            mach,
+            gamma,
+        ),
     }
+}
+
+/// `cp` bounded above by the stagnation pressure coefficient behind a
+/// normal shock (the Rayleigh pitot formula,
+/// [`crate::pressure::stagnation_pressure_coefficient`]): no point of a
+/// surface carries more than the stagnation point of a blunt body in the
+/// same stream. An attached cone stays below it (the Taylor–Maccoll
+/// solution up to detachment, Mach 1.05 to 50: test below); beyond
+/// detachment there is no conical flow, and Rasmussen's closed form times
+/// the edge ratio, which the table holds there, climbs without bound (4.2 ×
+/// the pitot pressure for a 75° cone at Mach 1.2). So the bound binds only
+/// there: on the steep tip of a blunt or short nose at low supersonic Mach
+/// numbers. NaN stays NaN.
+#[inline]
+pub fn pitot_bounded(cp: f64, mach: f64, gamma: f64) -> f64 {
+    let pitot = crate::pressure::stagnation_pressure_coefficient(mach, gamma);
+    if cp > pitot { pitot } else { cp }
 }
 
 /// True where the cone is so slender (`M tan θc` below
@@ -965,6 +989,38 @@ mod tests {
         let just_below = cone_normal_force_slope(1.2, 19.469f64.to_radians(), AIR).unwrap();
         assert_relative_eq!(held, 0.5 * just_below, max_relative = 2e-3);
         assert!(held < 0.9);
+    }
+
+    #[test]
+    fn surface_pressure_never_exceeds_the_pitot_pressure() {
+        use crate::pressure::stagnation_pressure_coefficient as pitot;
+        let table = ConeIncidenceTable::new();
+        // Attached cones stay below the pitot pressure on their own: the
+        // exact Taylor-Maccoll solution up to the last half-angle with an
+        // attached shock (searched here in 0.25 deg steps), so the bound
+        // changes nothing there.
+        for mach in [1.05, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0, 50.0] {
+            let mut deg = 0.25;
+            let mut last = None;
+            while let Some(cp) = cone_pressure_coefficient(mach, f64::to_radians(deg), AIR) {
+                last = Some((deg, cp));
+                deg += 0.25;
+            }
+            let (deg, cp) = last.unwrap();
+            assert!(cp < pitot(mach, AIR), "Mach {mach}, {deg} deg: {cp}");
+        }
+        // Beyond detachment the extrapolated closed form would exceed it
+        // (Mach 1.2, 75 deg: 4.2 x); bounded, it is the pitot pressure.
+        for (mach, deg) in [(1.2, 75.0), (1.5, 50.0), (3.0, 60.0), (10.0, 89.0)] {
+            let t = f64::to_radians(deg);
+            assert!(cone_cp_rasmussen(mach, t, AIR) > pitot(mach, AIR));
+            assert_eq!(table.cone_cp(mach, t), pitot(mach, AIR));
+            assert_eq!(cone_cp(mach, t, 1.3), pitot(mach, 1.3));
+        }
+        // Another gas takes the direct solution, bounded the same way; NaN
+        // stays NaN.
+        assert!(cone_cp(3.0, f64::NAN, 1.3).is_nan());
+        assert!(pitot_bounded(f64::NAN, 3.0, AIR).is_nan());
     }
 
     #[test]

@@ -186,10 +186,15 @@ fn the_payload_capacity_is_near_the_published_figure() {
 }
 
 /// `article-table-2` is the first wave's vehicle and guidance: its 6-DOF
-/// reference flight is the one the first wave's build flew (its `lvmdo
+/// reference flight was the one the first wave's build flew (its `lvmdo
 /// reference --json` at b32a267: h 741 146.4921312835 m, V
-/// 7486.4334585182305 m/s, gamma −0.01868247846376952 deg). A regression
-/// pin, not a validation.
+/// 7486.4334585182305 m/s, gamma −0.01868247846376952 deg) until the cone
+/// pressure was bounded by the pitot pressure (2026-12-24): the first two
+/// slices of the fairing's tangent ogive (35°–36°, beyond the cone's shock
+/// detachment there) had carried up to 1.16 times the stagnation pressure
+/// from Mach 1.2 (the supersonic start, whose value the transonic rise
+/// meets) to 1.3, and the flight moved by +49.5 m and −0.025 m/s. A regression pin of the current model, not a
+/// validation: it catches any change that moves this flight unannounced.
 #[test]
 fn article_table_2_keeps_the_first_waves_flight() {
     let a = CoupledAnalysis::minotaur_i_vehicle("article-table-2").unwrap();
@@ -197,11 +202,11 @@ fn article_table_2_keeps_the_first_waves_flight() {
         .evaluate(&a.reference_design(), &options(Dof::Six))
         .insertion
         .unwrap();
-    assert_relative_eq!(ins.altitude_m, 741_146.4921312835, max_relative = 1e-12);
-    assert_relative_eq!(ins.velocity_m_s, 7486.4334585182305, max_relative = 1e-12);
+    assert_relative_eq!(ins.altitude_m, 741_196.0315053426, max_relative = 1e-12);
+    assert_relative_eq!(ins.velocity_m_s, 7486.408260716614, max_relative = 1e-12);
     assert_relative_eq!(
         ins.flight_path_angle_rad.to_degrees(),
-        -0.01868247846376952,
+        -0.01867721646352695,
         max_relative = 1e-9
     );
 }
