@@ -220,7 +220,7 @@ fn a_run_whose_worker_rank_is_killed_resumes_to_the_uninterrupted_run() {
     }
     let kept = designs(&db);
     assert!(
-        kept.len() % 12 == 0 && kept.len() < 12 * 60,
+        kept.len().is_multiple_of(12) && kept.len() < 12 * 60,
         "whole iterations only, and not all of them: {} designs",
         kept.len()
     );

@@ -258,7 +258,7 @@ fn the_database_is_readable_while_optimize_writes_it() {
             let (code, stdout, err) = lvmdo(&["designs", "--db", db.to_str().unwrap(), "--json"]);
             if code == 0 {
                 let n = json(&stdout)["counts"]["evaluations"].as_u64().unwrap();
-                assert!(n % 8 == 0, "only whole iterations are visible: {n}");
+                assert!(n.is_multiple_of(8), "only whole iterations are visible: {n}");
                 reads += 1;
             } else {
                 // The file exists before its schema is committed.

@@ -1014,8 +1014,9 @@ mod tests {
         for (mach, deg) in [(1.2, 75.0), (1.5, 50.0), (3.0, 60.0), (10.0, 89.0)] {
             let t = f64::to_radians(deg);
             assert!(cone_cp_rasmussen(mach, t, AIR) > pitot(mach, AIR));
-            assert_eq!(table.cone_cp(mach, t), pitot(mach, AIR));
-            assert_eq!(cone_cp(mach, t, 1.3), pitot(mach, 1.3));
+            // Exactly the bound (the same bits).
+            assert_eq!(table.cone_cp(mach, t).to_bits(), pitot(mach, AIR).to_bits());
+            assert_eq!(cone_cp(mach, t, 1.3).to_bits(), pitot(mach, 1.3).to_bits());
         }
         // Another gas takes the direct solution, bounded the same way; NaN
         // stays NaN.

@@ -488,10 +488,11 @@ fn complete_iterations(stored: Vec<EvaluatedDesign>, n: usize) -> Vec<Vec<Evalua
             replay.push(Vec::with_capacity(n));
         }
         let current = replay.len();
-        if let Some(last) = replay.last_mut() {
-            if d.iteration + 1 == current && d.particle == last.len() {
-                last.push(d);
-            }
+        if let Some(last) = replay.last_mut()
+            && d.iteration + 1 == current
+            && d.particle == last.len()
+        {
+            last.push(d);
         }
     }
     while replay.last().is_some_and(|it| it.len() != n) {

@@ -195,14 +195,14 @@ pub fn parse_species(text: &str) -> Result<Vec<Species>, ThermoError> {
                     "needs 0 < t_min_k < t_max_k and finite coefficients",
                 ));
             }
-            if let Some(prev) = intervals.last().map(|p: &Interval| p.t_max_k) {
-                if (iv.t_min_k - prev).abs() > 1e-9 * prev {
-                    return Err(bad(
-                        at(&format!("intervals[{i}].t_min_k")),
-                        iv.t_min_k.to_string(),
-                        "intervals must be contiguous and sorted",
-                    ));
-                }
+            if let Some(prev) = intervals.last().map(|p: &Interval| p.t_max_k)
+                && (iv.t_min_k - prev).abs() > 1e-9 * prev
+            {
+                return Err(bad(
+                    at(&format!("intervals[{i}].t_min_k")),
+                    iv.t_min_k.to_string(),
+                    "intervals must be contiguous and sorted",
+                ));
             }
             intervals.push(Interval {
                 t_min_k: iv.t_min_k,
