@@ -819,8 +819,17 @@ pub fn cone_cp(mach: f64, half_angle_rad: f64, gamma: f64) -> f64 {
 /// the pitot pressure for a 75° cone at Mach 1.2). So the bound binds only
 /// there: on the steep tip of a blunt or short nose at low supersonic Mach
 /// numbers. NaN stays NaN.
+///
+/// The stagnation pressure coefficient is at least 1 at every Mach number
+/// (1 + M²/4 + … isentropically, and rising behind a normal shock from its
+/// sonic value: 1.276 to 1.839 for air), so a `cp` of 1 or less is
+/// returned without computing it: the aerodynamic regeneration calls this
+/// for every slice at every Mach number, and almost every call is that.
 #[inline]
 pub fn pitot_bounded(cp: f64, mach: f64, gamma: f64) -> f64 {
+    if cp <= 1.0 {
+        return cp;
+    }
     let pitot = crate::pressure::stagnation_pressure_coefficient(mach, gamma);
     if cp > pitot { pitot } else { cp }
 }
@@ -1017,6 +1026,15 @@ mod tests {
             // Exactly the bound (the same bits).
             assert_eq!(table.cone_cp(mach, t).to_bits(), pitot(mach, AIR).to_bits());
             assert_eq!(cone_cp(mach, t, 1.3).to_bits(), pitot(mach, 1.3).to_bits());
+        }
+        // The shortcut below Cp = 1 assumes the bound is never under 1:
+        // the pitot coefficient from just above Mach 1 to Mach 50, for air
+        // and for gases from γ = 1.1 to 1.67.
+        for gamma in [1.1, 1.2, 1.3, AIR, 1.67] {
+            for i in 0..=400 {
+                let mach = 1.0 + 1e-6 + 49.0 * f64::from(i) / 400.0;
+                assert!(pitot(mach, gamma) > 1.0, "Mach {mach}, gamma {gamma}");
+            }
         }
         // Another gas takes the direct solution, bounded the same way; NaN
         // stays NaN.
