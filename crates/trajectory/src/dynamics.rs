@@ -10,9 +10,10 @@
 //! Integrating in ECI keeps the two-body invariants (energy, angular
 //! momentum) exact properties of the ODE, which the tests check; the Earth
 //! rotation enters through the air-relative velocity `v − ω×r` (the
-//! atmosphere co-rotates), the geodetic position of `R(t)ᵀ r`, and the
-//! initial state. J2 gravity is axisymmetric about the spin axis, so the
-//! ECEF acceleration function holds in ECI unchanged.
+//! atmosphere co-rotates) and the initial state, and the records' latitude
+//! and longitude come from `R(t)ᵀ r`. J2 gravity and the height above the
+//! ellipsoid ([`ellipsoid_height_m`]) are axisymmetric about the spin axis,
+//! so both hold in ECI unchanged and no evaluation turns into ECEF.
 //!
 //! **Rotation (Eq. 6 with J-dot).** `d(Jω)/dt = M − ω × Jω` about the CG,
 //! hence `J ω̇ = M − ω × Jω − J̇ ω` with `J̇ = (dJ/dm_burned) ṁ` from the mass
