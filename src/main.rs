@@ -92,9 +92,8 @@ fn main() -> ExitCode {
 }
 
 /// The commands other than `optimize`, `dispersion` and `trade` run in one
-/// process:
-/// under an MPI job of several ranks they refuse (each rank would write
-/// the same files).
+/// process: under an MPI job of several ranks they refuse (each rank would
+/// write the same files).
 fn one_process(ranks: usize) -> cli::CliError {
     // `lvmdo` has no options of its own: the first argument is the command.
     let name = std::env::args().nth(1).unwrap_or_default();

@@ -3,11 +3,13 @@
 //! workers' [`Ranks::serve`]. See the parent module for the scheme.
 //!
 //! Messages (bytes, postcard): the coordinator sends `WORK` (a [`Work`]:
-//! the batch's job and result types, the chunk's first index, its jobs)
-//! and, at the end, an empty `STOP`; a worker answers each `WORK` with a
-//! `DONE` (a [`Done`]: the chunk's first index, its results). Only the
-//! thread that runs the command calls MPI (`MPI_THREAD_FUNNELED`); rank
-//! 0's evaluating thread and rayon's threads only evaluate.
+//! the batch's job and result types, the run context's hash, the chunk's
+//! first index, its jobs), an empty `PHASE_END` at the end of a phase
+//! (`trade`'s rows) and, at the end, an empty `STOP`; a worker answers
+//! each `WORK` with a `DONE` (a [`Done`]: the chunk's first index, its
+//! results). Only the thread that runs the command calls MPI
+//! (`MPI_THREAD_FUNNELED`); rank 0's evaluating thread and rayon's threads
+//! only evaluate.
 
 use std::cell::Cell;
 use std::collections::VecDeque;

@@ -180,11 +180,11 @@ pub fn fly_ballistic(
     let mu = settings.gravity.mu_m3_s2();
     let mut x = Ballistic::from_iterator(r_eci_m.iter().chain(&v_eci_m_s).copied());
     let ground = settings.ground_altitude_m;
-    let height = |_: f64, x: &Ballistic| ellipsoid_height_m(&Vector3::new(x[0], x[1], x[2]));
-    if height(t_s, &x) <= ground {
+    let height = |x: &Ballistic| ellipsoid_height_m(&Vector3::new(x[0], x[1], x[2]));
+    if height(&x) <= ground {
         return Err(TrajectoryError::bad(
             "start altitude_m",
-            height(t_s, &x),
+            height(&x),
             "is at or below the ground",
         ));
     }
@@ -200,9 +200,9 @@ pub fn fly_ballistic(
         settings.max_step_s,
         &settings.tolerances,
         |t0, t1, x1, dp| {
-            let h = height(t1, x1);
+            let h = height(x1);
             if h <= ground {
-                let (ti, xi) = locate_on_dense(dp, t0, t1, 1e-9, |t, x| height(t, x) - ground);
+                let (ti, xi) = locate_on_dense(dp, t0, t1, 1e-9, |_, x| height(x) - ground);
                 end = Some(impact(ti, &xi));
                 return false;
             }
@@ -233,7 +233,7 @@ pub fn fly_ballistic(
     }
     Ok(BallisticEnd::Timeout {
         t_s: reached,
-        altitude_m: height(reached, &x),
+        altitude_m: height(&x),
     })
 }
 
